@@ -78,6 +78,8 @@ def test_frank_options_are_checked():
         sections.coefficients(CIRCLE, [1.0], "frank", n_segments=30, extrapolation=2)
     with pytest.raises(ValueError, match="richardson"):
         sections.coefficients(CIRCLE, [1.0], "frank", richardson="yes")
+    with pytest.raises(ValueError, match="graded"):
+        sections.coefficients(CIRCLE, [1.0], "frank", graded="auto")
 
 
 def test_default_extrapolation_with_odd_segment_counts():

@@ -9,7 +9,7 @@ import scipy.special as sc
 from scipy.integrate import quad
 
 from seaway import sections
-from seaway.sections import greens
+from seaway.sections import frank, greens
 
 G = 9.81
 RHO = 1000.0
@@ -223,33 +223,67 @@ def test_energy_identity_frank_default():
             assert np.max(err[below_lid]) < 3e-3 and np.max(err) < 3e-2, (mode, err)
 
 
+#: Accuracy setting per test section: finest of four nested segmentations, three Richardson levels.
+#: The near-rectangle close fit (bilge radius 0.12 m on a 10 m half-breadth) and the flatter forms need
+#: 768 segments for their coarsest level (96) to lie in the asymptotic range; the semicircle 384.
+ACCURATE_SEGMENTS = {"circle": 384, "lewis-H1.3": 768, "lewis-H0.6": 768, "s175-midship": 768,
+                     "rectangle-20x10": 768}
+
+
 @pytest.mark.parametrize("section", TEST_SECTIONS, ids=TEST_IDS)
 def test_energy_identity_frank_accuracy_setting(section):
-    # nested segmentations 192, 96, 48, 24 with three Richardson levels.  Damping from the pressure
-    # integral, wave amplitude from the far field of the sources: independent.  Below the lid
-    # (omega sqrt(b/g) <= 1) the error series is clean and the identity holds to 2.5e-5 (1e-7 for the
-    # semicircle and the Lewis form H0 = 1.3); with the lid it stalls near 1e-4 (5e-4 in the tiny
-    # heave damping of the rectangle at omega sqrt(b/g) = 2.2)
+    # N' = rho g^2/omega^3 (eta_a/x_a)^2 to 1e-6 over omega sqrt(b/g) = 0.1 .. 2.2, the upper half with
+    # the irregular-frequency lid.  Damping from the pressure integral over the body, wave amplitude from
+    # the far field of all sources (body and lid): two independent routes.  Four nested segmentations
+    # and three Richardson levels; where the lid is used the segments are graded towards the waterline
+    # (frank.waterline_grading), without which the series is not clean (see the next test).  Measured:
+    # at most 6e-7 (semicircle, heave, 384 segments), 2e-7 or less for the others (768).  The roll form
+    # (about z = -0.2 m) and the sway-roll coupling |N'_24| = rho g^2/omega^3 eta_s eta_r (the damping of
+    # the antisymmetric pair has rank one) hold as well.
+    name = TEST_IDS[TEST_SECTIONS.index(section)]
     om = np.linspace(0.1, 2.2, 8) * np.sqrt(G / _half_breadth(section))
-    ds = sections.coefficients(section, om, "frank", rho=RHO, g=G, roll_axis_z=-0.2, n_segments=192,
-                               extrapolation=3)
-    low = om * np.sqrt(_half_breadth(section) / G) <= 1.0 + 1e-9
-    smooth = section is CIRCLE or section is TEST_SECTIONS[1]
+    ds = sections.coefficients(section, om, "frank", rho=RHO, g=G, roll_axis_z=-0.2,
+                               n_segments=ACCURATE_SEGMENTS[name], extrapolation=3)
     for mode in ("sway", "heave") + (() if section is CIRCLE else ("roll",)):
         err = np.abs(energy_error(ds, mode))
-        assert np.max(err[low]) < (2e-7 if smooth else 2.5e-5), (mode, err)
-        assert np.max(err[~low]) < 1e-3, (mode, err)
+        assert np.max(err) < 1e-6, (mode, err)
+    if section is not CIRCLE:
+        ratio = ds.wave_amplitude_ratio
+        cross = RHO * G**2 / om**3 * ratio.sel(radiating_mode="sway").values * ratio.sel(radiating_mode="roll").values
+        err = np.abs(ds.damping.sel(mode="sway_roll").values) / cross - 1.0
+        assert np.max(np.abs(err)) < 1e-6, err
 
 
-def test_energy_identity_frank_with_lid_best_level():
-    # with the interior lid the error series in the segment length is not clean: 192 segments and
-    # three levels stall at 1e-5 .. 5e-4; 384 segments and four levels reach 5e-7 (sway) and 1.3e-6
-    # (heave) on the Lewis form H0 = 1.3 at the lid frequencies omega sqrt(b/g) = 1.3 .. 2.2
-    sec = TEST_SECTIONS[1]
+def test_waterline_grading_makes_the_lid_series_clean():
+    # Lewis form H0 = 0.6 at the lid frequencies, 384 segments and three levels: with equal segments the
+    # lid's corner singularity leaves 1.4e-5 (heave) and 4e-6 (sway) in the energy identity, graded
+    # 2.3e-6 and 2.9e-7
+    sec = TEST_SECTIONS[2]
     om = np.linspace(0.1, 2.2, 8)[4:] * np.sqrt(G / _half_breadth(sec))
-    ds = sections.coefficients(sec, om, "frank", rho=RHO, g=G, n_segments=384, extrapolation=4)
-    assert np.max(np.abs(energy_error(ds, "sway"))) < 1e-6
-    assert np.max(np.abs(energy_error(ds, "heave"))) < 2e-6
+    err = {flag: sections.coefficients(sec, om, "frank", rho=RHO, g=G, n_segments=384, extrapolation=3,
+                                       graded=flag) for flag in (False, True)}
+    for mode in ("heave", "sway"):
+        plain = np.max(np.abs(energy_error(err[False], mode)))
+        graded = np.max(np.abs(energy_error(err[True], mode)))
+        assert graded < plain / 4, (mode, plain, graded)
+
+
+def test_waterline_grading_properties():
+    s = np.linspace(0.0, 1.0, 2001)
+    g = frank.waterline_grading(s)
+    assert g[0] == 0.0 and g[-1] == 1.0 and np.all(np.diff(g) > 0)
+    # slope 1 at the keel end, third-order contact at the waterline: 1 - g = 3 (1 - s)^3 + O((1 - s)^4)
+    assert abs((g[1] - g[0]) / (s[1] - s[0]) - 1.0) < 1e-2
+    t = 1.0 - s[-20:-1]
+    assert np.allclose((1.0 - g[-20:-1]) / t**3, 3.0 - 2.0 * t)
+    # nested: every second node of a graded sampling of a mapped section is the sampling with half the nodes
+    sec = TEST_SECTIONS[1]
+    fine = sections.offsets_of(sec, 48, graded=True)
+    coarse = sections.offsets_of(sec, 24, graded=True)
+    assert np.allclose(fine[0][::2], coarse[0]) and np.allclose(fine[1][::2], coarse[1])
+    # and the last segments are much shorter than the first ones
+    length = np.hypot(np.diff(fine[0]), np.diff(fine[1]))
+    assert length[-1] < 0.01 * length[0]
 
 
 def test_frank_refines_segments_at_short_waves():

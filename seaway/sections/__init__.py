@@ -104,7 +104,7 @@ def _check_mapping(section: Any) -> tuple[float, np.ndarray]:
     return scale, coef
 
 
-def offsets_of(section: Any, n_segments: int = 24) -> tuple[np.ndarray, np.ndarray]:
+def offsets_of(section: Any, n_segments: int = 24, graded: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Offsets (y, z) of a section, keel to waterline.
 
     Parameters
@@ -114,6 +114,10 @@ def offsets_of(section: Any, n_segments: int = 24) -> tuple[np.ndarray, np.ndarr
         ``n_segments + 1`` points equally spaced in the mapping angle.
     n_segments : int, optional
         Number of segments for a mapped section.
+    graded : bool, optional
+        Sample a mapped section at mapping angles graded towards the
+        waterline (:func:`seaway.sections.frank.waterline_grading`) instead
+        of equally spaced ones.
 
     Returns
     -------
@@ -122,7 +126,8 @@ def offsets_of(section: Any, n_segments: int = 24) -> tuple[np.ndarray, np.ndarr
     """
     if _is_mapping(section):
         scale, coef = _check_mapping(section)
-        w, _ = ursell_tasai.contour(scale, coef, np.linspace(0.0, 0.5 * np.pi, n_segments + 1))
+        s = np.linspace(0.0, 1.0, n_segments + 1)
+        w, _ = ursell_tasai.contour(scale, coef, 0.5 * np.pi * (frank.waterline_grading(s) if graded else s))
         z = w.imag
         z[-1] = 0.0
         y = w.real
@@ -160,7 +165,7 @@ MAX_REFINEMENT = 16
 
 
 def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True, richardson: bool | None = None,
-           extrapolation: int = 0, refine: bool = True):
+           extrapolation: int = 0, refine: bool = True, graded: bool | None = None):
     """Frank's method: segments from the section, refinement at short waves, Richardson extrapolation.
 
     Segments.  A mapped section is sampled at ``n_segments + 1`` points
@@ -190,12 +195,27 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
     ``extrapolation = L`` (``richardson=True`` is L = 1, then N must halve
     exactly) the results for N, N/2, ..., N/2^L nested segmentations (same
     lid segmentation, halved) are combined by repeated Richardson
-    extrapolation assuming an error series in h, h^2, ..., h^L.  Measured
+    extrapolation assuming an error series in h, h^2, ..., h^L.
+
+    Grading.  Where the interior lid is used, the source density is
+    logarithmically singular at the waterline and equal segments leave an
+    error h^2 ln h that stalls the extrapolation; with ``graded=True`` the
+    segments of a mapped section and of the lid are graded towards the
+    waterline (:func:`seaway.sections.frank.waterline_grading`) at those
+    frequencies.
+    By default (``graded=None``) this is done when two or more levels are
+    extrapolated; for the default single Richardson step on 24 segments the
+    meshes are too coarse for it to pay (over omega sqrt(R/g) = 0.2 .. 2.2
+    the semicircle's heave added mass then deviates from Ursell-Tasai by at
+    most 0.07 % of its maximum with equal segments, 0.13 % graded).
+    Offsets are not graded: the corners of their polygon spoil the clean
+    series anyway (on the S-175 midship offsets grading changed the energy
+    identity by less than a factor 2, either way).  Measured
     over omega sqrt(b/g) = 0.1 .. 2.2 (b the waterline half-breadth) with
-    N = 192, L = 3: where no lid is needed the energy identity then holds
-    to about 1e-8 (the series in powers of h is clean); at the frequencies
-    that use the lid it stalls at 1e-5 .. 5e-4 (the lid's own
-    discretisation error, which has no clean power series).
+    L = 3: the energy identity holds to 6e-7 on the semicircle with
+    N = 384, and to 2e-7 on the Lewis forms, the S-175 midship close fit
+    and the 10-term close fit of a rectangle with N = 768, on both sides of
+    the lid threshold.
     """
     if int(extrapolation) != extrapolation or extrapolation < 0:
         raise ValueError(f"extrapolation must be a non-negative integer, got {extrapolation!r}")
@@ -203,6 +223,8 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
         raise ValueError(f"n_segments must be an integer >= 2, got {n_segments!r}")
     if richardson not in (None, True, False):
         raise ValueError(f"richardson must be True, False or None (default), got {richardson!r}")
+    if graded not in (None, True, False):
+        raise ValueError(f"graded must be True, False or None (default), got {graded!r}")
     n_segments = int(n_segments)
     strict = richardson is True or extrapolation > 0      # exact halving required
     levels = max(int(extrapolation), 0 if richardson is False else 1)
@@ -217,8 +239,8 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
         if levels:
             ratio = n_segments / -(-n_segments // 2)
 
-        def polygon(level: int, factor: int) -> tuple[np.ndarray, np.ndarray]:
-            return offsets_of(section, (n_segments if level == 0 else -(-n_segments // 2**level)) * factor)
+        def polygon(level: int, factor: int, graded: bool) -> tuple[np.ndarray, np.ndarray]:
+            return offsets_of(section, (n_segments if level == 0 else -(-n_segments // 2**level)) * factor, graded)
     else:
         y0, z0 = frank.offsets_polygon(*offsets_of(section))
         sides = y0.size - 1
@@ -237,24 +259,36 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
             if levels:
                 ratio = sides / (vertices(1).size - 1)
 
-            def polygon(level: int, factor: int) -> tuple[np.ndarray, np.ndarray]:
+            def polygon(level: int, factor: int, _graded: bool) -> tuple[np.ndarray, np.ndarray]:
                 keep = vertices(level)
                 return frank.subdivide(y0[keep], z0[keep], factor)
         else:
             # nested resampling: the coarsest level splits each side, finer levels halve those segments
             counts = frank.allocate_segments(y0, z0, max(sides, -(-n_segments // step)))
 
-            def polygon(level: int, factor: int) -> tuple[np.ndarray, np.ndarray]:
+            def polygon(level: int, factor: int, _graded: bool) -> tuple[np.ndarray, np.ndarray]:
                 return frank.subdivide(y0, z0, counts * 2 ** (levels - level) * factor)
 
-    coarse = polygon(levels, 1)
-    # the refinement keeps every level, the coarsest included, below the quarter wave length
-    h_max = float(np.max(np.hypot(np.diff(coarse[0]), np.diff(coarse[1]))))
+    coarse = polygon(levels, 1, False)
     n_lid = frank.default_lid_segments(*coarse) * step
+    # where the lid is used the segments of a mapped section are graded towards the waterline
+    if graded is None:
+        graded = levels >= 2
+    if lid and graded and _is_mapping(section):
+        use_grading = frank.needs_lid(*coarse, nu)
+    else:
+        use_grading = np.zeros(nu.size, dtype=bool)
     factor = np.ones(nu.size, dtype=int)
     if refine:
-        need = nu * h_max / (2.0 * np.pi * MAX_SEGMENT_WAVELENGTH)
-        factor = 2 ** np.ceil(np.log2(np.maximum(need, 1.0))).astype(int)
+        # the refinement keeps every level, the coarsest included, below the quarter wave length
+        for flag in (False, True):
+            band = use_grading == flag
+            if not np.any(band):
+                continue
+            cy, cz = polygon(levels, 1, flag)
+            h_max = float(np.max(np.hypot(np.diff(cy), np.diff(cz))))
+            need = nu[band] * h_max / (2.0 * np.pi * MAX_SEGMENT_WAVELENGTH)
+            factor[band] = 2 ** np.ceil(np.log2(np.maximum(need, 1.0))).astype(int)
         if np.any(factor > MAX_REFINEMENT):
             bad = float(nu[factor > MAX_REFINEMENT].min())
             warnings.warn(f"Frank: from wave number omega^2/g = {bad:.4g} 1/m on, the segments are longer than "
@@ -262,16 +296,18 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
                           "refinement; results there are unreliable (raise n_segments)", stacklevel=3)
             factor = np.minimum(factor, MAX_REFINEMENT)
     out: dict[str, np.ndarray] = {}
-    for f in np.unique(factor):
-        band = factor == f
-        results = [frank.solve(*polygon(level, int(f)), nu[band], lid=lid, n_lid=n_lid * int(f) // 2**level)
-                   for level in range(levels + 1)]
-        weights = extrapolation_weights(levels, ratio)
-        for key in results[0]:
-            value = sum(w * r[key] for w, r in zip(weights, results))
-            if key not in out:
-                out[key] = np.zeros((nu.size,) + value.shape[1:], dtype=value.dtype)
-            out[key][band] = value
+    weights = extrapolation_weights(levels, ratio)
+    for flag in (False, True):
+        for f in np.unique(factor[use_grading == flag]):
+            band = (factor == f) & (use_grading == flag)
+            results = [frank.solve(*polygon(level, int(f), flag), nu[band], lid=lid,
+                                   n_lid=n_lid * int(f) // 2**level, graded_lid=flag)
+                       for level in range(levels + 1)]
+            for key in results[0]:
+                value = sum(w * r[key] for w, r in zip(weights, results))
+                if key not in out:
+                    out[key] = np.zeros((nu.size,) + value.shape[1:], dtype=value.dtype)
+                out[key][band] = value
     return out
 
 
@@ -279,9 +315,9 @@ def extrapolation_weights(levels: int, ratio: float = 2.0) -> np.ndarray:
     """Weights of the results for segment lengths h, r h, ..., r^L h that remove the terms h .. h^L.
 
     Repeated Richardson extrapolation written as one weighted sum: the
-    error of Frank's method is a series in powers of the segment length h.
-    (With the interior lid the series is not clean: adding a term h^2 ln h
-    in place of h^3 made the energy identity worse, not better.)
+    error of Frank's method is a series in powers of the segment length h
+    (where the interior lid is used, only on meshes graded towards the
+    waterline: see :func:`seaway.sections.frank.waterline_grading`).
 
     Parameters
     ----------
@@ -394,8 +430,11 @@ def coefficients(section: Any, omega: Any, method: str = "ursell-tasai", rho: fl
         :data:`seaway.sections.ursell_tasai.DEFAULT_MULTIPOLES`, plus tail
         functions), ``n_segments`` (default 24), ``lid`` (default True),
         ``richardson`` (default None: one Richardson step with about half the
-        segments; False: none) and ``extrapolation`` (levels of Richardson
-        extrapolation in the segment length) for Frank.
+        segments; False: none), ``extrapolation`` (levels of Richardson
+        extrapolation in the segment length), ``graded`` (segments graded
+        towards the waterline where the lid is used; default None: when two
+        or more levels are extrapolated) and ``refine`` (default True) for
+        Frank.
 
     Returns
     -------

@@ -36,12 +36,24 @@ to 5 (1 to 1.4 % with Richardson extrapolation); without the lid the
 rectangle's offsets give values within about 1 % of it there, but a band
 some 0.5 wide around each irregular frequency is off by up to 3 %.  Both converge to the
 multipole result; the lid is therefore used only from 0.7 times the lower
-bound of the first irregular frequency on (:data:`LID_SAFETY`).  Richardson
-extrapolation (the default of :func:`seaway.sections.coefficients`) removes
-most of the first-order error, but with the lid the error series is not a
-clean power series (an added h^2 ln h term did not help), so extrapolation
-stalls earlier there: the energy identity reaches 1e-5 .. 5e-4 with 192
-segments and three levels, 5e-7 .. 3e-5 with 384 and four.
+bound of the first irregular frequency on (:data:`LID_SAFETY`).
+
+The waterline corner.  Inside the section the lid (zero vertical velocity)
+meets the hull (interior potential equal to the exterior one) at a right
+angle for a mapped section.  The local solutions of that Dirichlet-Neumann
+corner are r^lambda cos(lambda theta) with lambda = 1, 3, ..., and the hull
+data, linear in the distance r from the waterline, resonate with
+lambda = 1: the interior potential has an r ln r term and the source
+density a ln r singularity at the waterline.  With equal segments the error
+then contains h^2 ln h, which Richardson extrapolation in powers of h does
+not remove (the energy identity stalled at 1e-5 .. 5e-4 with 192 segments
+and three levels).  Segments graded towards the waterline with
+:func:`waterline_grading`, on the hull and on the lid, push the singular
+part beyond the third order; :func:`seaway.sections.coefficients` uses them
+where the lid is in use and two or more levels are extrapolated.  Measured
+with three levels over omega sqrt(b/g) = 0.1 .. 2.2: the energy identity
+holds to 6e-7 on the semicircle at 384 segments and to 2e-7 on the Lewis
+forms, the S-175 midship close fit and the rectangle's close fit at 768.
 
 Speed.  The special functions are evaluated once per (field point, segment
 end) pair and wave number, on rays X = nu c (:func:`seaway.sections.greens.ray_terms`), and
@@ -55,8 +67,36 @@ import numpy as np
 
 from seaway.sections.greens import ray_terms
 
-__all__ = ["LID_SAFETY", "Segments", "allocate_segments", "default_lid_segments", "offsets_polygon",
-           "segments_from_offsets", "solve", "subdivide"]
+__all__ = ["LID_SAFETY", "Segments", "allocate_segments", "default_lid_segments", "needs_lid", "offsets_polygon",
+           "segments_from_offsets", "solve", "subdivide", "waterline_grading"]
+
+
+def waterline_grading(s: np.ndarray) -> np.ndarray:
+    """Node positions graded towards the waterline: g(s) = 1 - (1 - s)^3 (1 + 2 s).
+
+    Maps equally spaced parameters s in [0, 1] (s = 1 at the waterline) to
+    fractions g(s) with g(0) = 0, g(1) = 1, g'(0) = 1 and g'(s) = (1 - s)^2
+    (1 + 8 s) >= 0: near the keel the spacing is the uniform one, in the
+    middle at most 1.69 times it, and at the waterline the distance of node
+    k from the end falls like (k/N)^3.  The interior lid makes the source
+    density logarithmically singular where the lid meets the hull (see the
+    module notes); with this grading the singular part of the
+    discretisation error drops below the third order in 1/N, so the nested
+    Richardson extrapolation of :func:`seaway.sections.coefficients` sees a
+    clean power series again.
+
+    Parameters
+    ----------
+    s : array_like
+        Parameters in [0, 1] [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Graded fractions in [0, 1] [-], increasing with s.
+    """
+    s = np.asarray(s, dtype=float)
+    return 1.0 - (1.0 - s) ** 3 * (1.0 + 2.0 * s)
 
 
 class Segments:
@@ -84,8 +124,8 @@ class Segments:
         return self.start.size
 
 
-def segments_from_offsets(y: np.ndarray, z: np.ndarray,
-                          n_lid: int | None = None) -> tuple[Segments, Segments | None]:
+def segments_from_offsets(y: np.ndarray, z: np.ndarray, n_lid: int | None = None,
+                          graded_lid: bool = False) -> tuple[Segments, Segments | None]:
     """Check offsets and build the body segments and, for a floating section, the interior lid.
 
     Parameters
@@ -97,8 +137,11 @@ def segments_from_offsets(y: np.ndarray, z: np.ndarray,
         last point lies on the centre plane below the waterline is taken as
         submerged (closed contour).
     n_lid : int, optional
-        Number of lid segments (equal lengths); by default about the
-        waterline half-breadth over the mean segment length, at least 4.
+        Number of lid segments; by default about the waterline half-breadth
+        over the mean segment length, at least 4.
+    graded_lid : bool, optional
+        Grade the lid segments towards the waterline with
+        :func:`waterline_grading` (default: equal lengths).
 
     Returns
     -------
@@ -150,7 +193,8 @@ def segments_from_offsets(y: np.ndarray, z: np.ndarray,
         if int(n_lid) != n_lid or n_lid < 1:
             raise ValueError(f"n_lid must be a positive integer, got {n_lid!r}")
         n_lid = int(n_lid)
-        ly = np.linspace(0.0, y[-1], n_lid + 1)
+        s = np.linspace(0.0, 1.0, n_lid + 1)
+        ly = y[-1] * (waterline_grading(s) if graded_lid else s)
         return body, Segments(ly, np.zeros_like(ly))
     if y[-1] <= tol and z[-1] < -tol:
         return body, None
@@ -361,7 +405,7 @@ def _far_field_integrals(seg_start, seg_end, seg_length, nu):
 
 
 def solve(y: np.ndarray, z: np.ndarray, nu: np.ndarray, lid: bool = True,
-          n_lid: int | None = None) -> dict[str, np.ndarray]:
+          n_lid: int | None = None, graded_lid: bool = False) -> dict[str, np.ndarray]:
     """Radiation solution by Frank's method for many frequencies.
 
     Parameters
@@ -376,6 +420,9 @@ def solve(y: np.ndarray, z: np.ndarray, nu: np.ndarray, lid: bool = True,
         False gives Frank's original method.
     n_lid : int, optional
         Number of lid segments (see :func:`segments_from_offsets`).
+    graded_lid : bool, optional
+        Grade the lid segments towards the waterline (see
+        :func:`segments_from_offsets`).
 
     Returns
     -------
@@ -385,7 +432,7 @@ def solve(y: np.ndarray, z: np.ndarray, nu: np.ndarray, lid: bool = True,
         about the origin, per unit velocity).
     """
     nu = np.asarray(nu, dtype=float)
-    body, lid_segments = segments_from_offsets(y, z, n_lid)
+    body, lid_segments = segments_from_offsets(y, z, n_lid, graded_lid)
     if lid and lid_segments is not None:
         low = ~_needs_lid(body, nu)
         if np.any(low) and not np.all(low):
@@ -396,6 +443,27 @@ def solve(y: np.ndarray, z: np.ndarray, nu: np.ndarray, lid: bool = True,
         if np.all(low):
             lid_segments = None
     return _solve(body, lid_segments if lid else None, nu)
+
+
+def needs_lid(y: np.ndarray, z: np.ndarray, nu: np.ndarray) -> np.ndarray:
+    """Which wave numbers the interior lid is used at, for offsets (y, z) [m].
+
+    Parameters
+    ----------
+    y, z : array_like
+        Offsets [m] as for :func:`segments_from_offsets`.
+    nu : array_like
+        Wave numbers omega^2/g [1/m].
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True from :data:`LID_SAFETY` times a lower bound of the first
+        irregular frequency on, for a section that cuts the waterline.
+    """
+    body, lid = segments_from_offsets(y, z)
+    nu = np.asarray(nu, dtype=float)
+    return _needs_lid(body, nu) if lid is not None else np.zeros(nu.shape, dtype=bool)
 
 
 def _needs_lid(body: Segments, nu: np.ndarray) -> np.ndarray:
