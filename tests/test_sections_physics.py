@@ -254,6 +254,18 @@ def test_energy_identity_frank_accuracy_setting(section):
         assert np.max(np.abs(err)) < 1e-6, err
 
 
+def test_energy_identity_frank_submerged_circle_offsets():
+    # a closed contour given as 769 offsets (used as given, no lid): the identity to 1e-9 with three
+    # levels (2.8e-10 measured); polygons with real corners converge more slowly (their corner
+    # singularities are not graded)
+    t = np.linspace(0.0, np.pi, 769)
+    om = np.linspace(0.2, 2.0, 6) * np.sqrt(G)
+    ds = sections.coefficients((np.sin(t), -3.0 - np.cos(t)), om, "frank", rho=RHO, g=G, n_segments=768,
+                               extrapolation=3)
+    for mode in ("sway", "heave"):
+        assert np.max(np.abs(energy_error(ds, mode))) < 1e-9, mode
+
+
 def test_waterline_grading_makes_the_lid_series_clean():
     # Lewis form H0 = 0.6 at the lid frequencies, 384 segments and three levels: with equal segments the
     # lid's corner singularity leaves 1.4e-5 (heave) and 4e-6 (sway) in the energy identity, graded
