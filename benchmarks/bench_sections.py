@@ -43,6 +43,10 @@ def main() -> None:
     mid = [secs[10]]
     t_acc = best_of(lambda: sections.coefficients_many(mid, omega, "frank", n_segments=192, extrapolation=3),
                     repeat=1)
+    half_breadth = sections.offsets_of(mid[0], 24)[0][-1]
+    omega8 = np.linspace(0.1, 2.2, 8) * np.sqrt(9.81 / half_breadth)      # the grid of the tests
+    t_check = best_of(lambda: sections.coefficients_many(mid, omega8, "frank", n_segments=768, extrapolation=3),
+                      repeat=1)
     print("21 sections x 100 frequencies, all modes")
     print(f"Ursell-Tasai, 10-term maps, 10 multipoles:       {t_ut:6.3f} s")
     print(f"Ursell-Tasai, 10-term maps, {sections.ursell_tasai.DEFAULT_MULTIPOLES} multipoles (default): "
@@ -52,6 +56,8 @@ def main() -> None:
     print(f"Frank, 24 segments, no extrapolation, lid:         {t_frp:6.3f} s")
     print(f"Frank accuracy setting (192/96/48/24 segments, 3 Richardson levels), one section x 100 "
           f"frequencies: {t_acc:6.3f} s")
+    print(f"Frank energy-identity setting of the tests (768/384/192/96 segments, 3 levels, graded where the "
+          f"lid is used), one section x 8 frequencies: {t_check:6.3f} s")
 
 
 if __name__ == "__main__":
