@@ -143,7 +143,7 @@ def heading_to_radians(heading_deg: float | np.ndarray) -> np.ndarray:
     """
     mu = np.asarray(heading_deg, dtype=float)
     if not np.all(np.isfinite(mu)):
-        raise ValueError(f"heading must be finite degrees, got {heading_deg!r}")
+        raise ValueError(f"heading must be finite degrees, got {heading_deg}")
     return np.deg2rad(mu)
 
 
@@ -213,5 +213,5 @@ def froude_number(speed: float | np.ndarray, length: float, g: float = G) -> np.
         Froude number [-].
     """
     if not length > 0:
-        raise ValueError(f"length must be positive, got {length!r}")
+        raise ValueError(f"length must be positive, got {length}")
     return np.asarray(speed, dtype=float) / math.sqrt(g * length)

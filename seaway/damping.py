@@ -41,9 +41,9 @@ __all__ = [
 def _non_negative(name: str, value: float | np.ndarray) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+        raise ValueError(f"{name} must be finite, got {value}")
     if np.any(arr < 0):
-        raise ValueError(f"{name} must be non-negative, got {value!r}")
+        raise ValueError(f"{name} must be non-negative, got {value}")
     return arr
 
 
@@ -110,7 +110,7 @@ def energy_per_cycle(force: Callable[[np.ndarray], np.ndarray], amplitude: float
     """
     _non_negative("amplitude", amplitude)
     if not omega > 0:
-        raise ValueError(f"omega must be positive, got {omega!r}")
+        raise ValueError(f"omega must be positive, got {omega}")
     t = np.arange(samples) * (2 * np.pi / omega / samples)
     v = -amplitude * omega * np.sin(omega * t)
     return float(np.sum(force(v) * v) * (2 * np.pi / omega / samples))
@@ -175,10 +175,10 @@ def iterate_amplitude(
         count += 1
         b = float(damping(a))
         if not np.isfinite(b) or b < 0:
-            raise ValueError(f"damping({a!r}) returned {b!r}; it must be a non-negative number")
+            raise ValueError(f"damping({a}) returned {b}; it must be a non-negative number")
         r = float(response(b))
         if not np.isfinite(r) or r < 0:
-            raise ValueError(f"response({b!r}) returned {r!r}; it must be a non-negative amplitude")
+            raise ValueError(f"response({b}) returned {r}; it must be a non-negative amplitude")
         return r - a
 
     upper = mismatch(0.0)
@@ -197,7 +197,7 @@ def troost_admiralty(length: float) -> float:
     0.60 < C_B < 0.80).
     """
     if not length > 0:
-        raise ValueError(f"length must be positive, got {length!r}")
+        raise ValueError(f"length must be positive, got {length}")
     return 0.0072 + 0.0304 / (math.log10(length) + 0.60)
 
 
@@ -216,7 +216,7 @@ def troost_resistance(speed: float | np.ndarray, volume: float, length: float, r
         Water density [kg/m^3].
     """
     if not volume > 0:
-        raise ValueError(f"volume must be positive, got {volume!r}")
+        raise ValueError(f"volume must be positive, got {volume}")
     u = np.asarray(speed, dtype=float)
     return 0.5 * rho * volume ** (2.0 / 3.0) * u**2 * troost_admiralty(length)
 
@@ -224,7 +224,7 @@ def troost_resistance(speed: float | np.ndarray, volume: float, length: float, r
 def troost_surge_damping(speed: float | np.ndarray, volume: float, length: float, rho: float = RHO_SEA) -> np.ndarray:
     """Total surge damping b11 = dR/dU = rho V^(2/3) U C_A [kg/s] (Troost)."""
     if not volume > 0:
-        raise ValueError(f"volume must be positive, got {volume!r}")
+        raise ValueError(f"volume must be positive, got {volume}")
     u = np.asarray(speed, dtype=float)
     return rho * volume ** (2.0 / 3.0) * u * troost_admiralty(length)
 
@@ -247,7 +247,7 @@ def ittc1957_friction(
     """
     u = np.asarray(speed, dtype=float)
     if np.any(u <= 0):
-        raise ValueError(f"speed must be positive for the ITTC-1957 line, got {speed!r}")
+        raise ValueError(f"speed must be positive for the ITTC-1957 line, got {speed}")
     if not (wetted_surface > 0 and length > 0):
         raise ValueError("wetted_surface and length must be positive")
     rn = u * length / nu
@@ -265,7 +265,7 @@ def ittc1957_surge_damping(
     """
     u = np.asarray(speed, dtype=float)
     if np.any(u <= 0):
-        raise ValueError(f"speed must be positive for the ITTC-1957 line, got {speed!r}")
+        raise ValueError(f"speed must be positive for the ITTC-1957 line, got {speed}")
     rn = u * length / nu
     lg = np.log10(rn) - 2.0
     cf = 0.075 / lg**2
@@ -289,7 +289,7 @@ def journee_barge(breadth: float, draught: float) -> dict[str, float]:
         ``kappa1`` [-] and ``kappa2`` [1/rad].
     """
     if not (breadth > 0 and draught > 0):
-        raise ValueError(f"breadth and draught must be positive, got {breadth!r}, {draught!r}")
+        raise ValueError(f"breadth and draught must be positive, got {breadth}, {draught}")
     return {"kappa1": 0.0013 * (breadth / draught) ** 2, "kappa2": 0.500}
 
 

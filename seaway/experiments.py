@@ -66,7 +66,7 @@ def _time_step(t: np.ndarray) -> float:
     if bad.size:
         i = int(bad[0])
         raise ValueError(
-            f"time t must have a uniform step: step {dt[i]!r} s at sample {i} differs from {step!r} s"
+            f"time t must have a uniform step: step {dt[i]} s at sample {i} differs from {step} s"
         )
     return step
 
@@ -390,9 +390,9 @@ def kappa_to_damping(
         ``cubic_damping`` b3 (units per unit of the motion).
     """
     if not natural_frequency > 0:
-        raise ValueError(f"natural_frequency must be positive, got {natural_frequency!r}")
+        raise ValueError(f"natural_frequency must be positive, got {natural_frequency}")
     if not restoring > 0:
-        raise ValueError(f"restoring must be positive, got {restoring!r}")
+        raise ValueError(f"restoring must be positive, got {restoring}")
     inertia = restoring / natural_frequency**2
     b1 = 2 * kappa.get("kappa1", 0.0) * inertia * natural_frequency
     b2 = 3 * np.pi * kappa.get("kappa2", 0.0) * inertia / 4
@@ -482,7 +482,7 @@ def forced_oscillation(
     if not (t.shape == f.shape == z.shape):
         raise ValueError(f"t, force and motion must have one shape, got {t.shape}, {f.shape}, {z.shape}")
     if not omega > 0:
-        raise ValueError(f"omega must be positive, got {omega!r}")
+        raise ValueError(f"omega must be positive, got {omega}")
     dt = _time_step(t)
     t0 = t[0] if start is None else float(start)
     period = 2 * np.pi / omega
@@ -564,10 +564,10 @@ def simulate_decay(
     from scipy.integrate import solve_ivp
 
     if not omega0 > 0:
-        raise ValueError(f"omega0 must be positive, got {omega0!r}")
+        raise ValueError(f"omega0 must be positive, got {omega0}")
     for name, v in (("kappa1", kappa1), ("kappa2", kappa2), ("kappa3", kappa3), ("noise", noise)):
         if v < 0:
-            raise ValueError(f"{name} must be non-negative, got {v!r}")
+            raise ValueError(f"{name} must be non-negative, got {v}")
     period = 2 * np.pi / omega0
     duration = 20 * period if duration is None else float(duration)
     dt = period / 100 if dt is None else float(dt)
@@ -633,9 +633,9 @@ def simulate_forced(
         ``force`` and ``motion`` against ``time``.
     """
     if not amplitude > 0:
-        raise ValueError(f"amplitude must be positive, got {amplitude!r}")
+        raise ValueError(f"amplitude must be positive, got {amplitude}")
     if not omega > 0:
-        raise ValueError(f"omega must be positive, got {omega!r}")
+        raise ValueError(f"omega must be positive, got {omega}")
     dt = 2 * np.pi / omega / samples_per_period
     t = np.arange(periods * samples_per_period) * dt
     arg = omega * t + phase

@@ -138,7 +138,7 @@ def _as_contour(x: float, y: Any, z: Any) -> Station:
     """Validate one station's offsets and order them from the lowest point up."""
     where = f"station x = {x:.6g} m"
     if not np.isfinite(x):
-        raise ValueError(f"station position must be finite, got {x!r}")
+        raise ValueError(f"station position must be finite, got {x}")
     y = np.asarray(y, dtype=float).ravel()
     z = np.asarray(z, dtype=float).ravel()
     if y.shape != z.shape:
@@ -148,16 +148,16 @@ def _as_contour(x: float, y: Any, z: Any) -> Station:
     if not (np.all(np.isfinite(y)) and np.all(np.isfinite(z))):
         raise ValueError(f"{where}: offsets contain NaN or infinite values")
     if np.any(y < 0):
-        raise ValueError(f"{where}: half-breadth below zero ({y.min()!r} m)")
+        raise ValueError(f"{where}: half-breadth below zero ({y.min()} m)")
     if z[0] > z[-1]:  # listed deck to keel, as in most offsets tables
         y, z = y[::-1].copy(), z[::-1].copy()
     dz = np.diff(z)
     if np.any(dz < 0):
         i = int(np.argmax(dz < 0))
         raise ValueError(f"{where}: heights are not monotonic along the contour "
-                         f"(z = {z[i]!r} then {z[i + 1]!r})")
+                         f"(z = {z[i]} then {z[i + 1]})")
     if z[-1] == z[0]:
-        raise ValueError(f"{where}: all points at the same height {z[0]!r} m")
+        raise ValueError(f"{where}: all points at the same height {z[0]} m")
     return Station(float(x), y, z)
 
 
@@ -218,7 +218,7 @@ class Hull:
         if not self.breadth > 0:
             object.__setattr__(self, "breadth", 2.0 * max(float(s.y.max()) for s in stations))
         if not (np.isfinite(self.rho) and self.rho > 0):
-            raise ValueError(f"rho must be positive, got {self.rho!r}")
+            raise ValueError(f"rho must be positive, got {self.rho}")
 
     # ------------------------------------------------------------------ geometry
     @property
@@ -243,7 +243,7 @@ class Hull:
             draught - trim x / lpp at each station.
         """
         if not np.isfinite(draught) or not np.isfinite(trim):
-            raise ValueError(f"draught and trim must be finite, got {draught!r} and {trim!r}")
+            raise ValueError(f"draught and trim must be finite, got {draught} and {trim}")
         return float(draught) - float(trim) * self.x / self.lpp
 
     def sections(self, draught: float | None = None, trim: float = 0.0) -> list[Section]:

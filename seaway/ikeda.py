@@ -424,24 +424,24 @@ def ikeda(
         if bad.size:
             raise ValueError(f"{name} must be non-negative; negative at section {int(bad[0])} (x = {xs[bad[0]]})")
     if not roll_amplitude > 0:
-        raise ValueError(f"roll_amplitude must be positive [rad], got {roll_amplitude!r}")
+        raise ValueError(f"roll_amplitude must be positive [rad], got {roll_amplitude}")
     if roll_amplitude > np.pi / 2:
-        raise ValueError(f"roll_amplitude is in radians and must be below pi/2, got {roll_amplitude!r}")
+        raise ValueError(f"roll_amplitude is in radians and must be below pi/2, got {roll_amplitude}")
     if not omega > 0:
-        raise ValueError(f"omega must be positive, got {omega!r}")
+        raise ValueError(f"omega must be positive, got {omega}")
     for name, v in (("length", length), ("breadth", breadth), ("draught", draught)):
         if not v > 0:
-            raise ValueError(f"{name} must be positive, got {v!r}")
+            raise ValueError(f"{name} must be positive, got {v}")
     u = np.atleast_1d(np.asarray(speed, dtype=float))
     if np.any(u < 0) or not np.all(np.isfinite(u)):
-        raise ValueError(f"speed must be finite and non-negative, got {speed!r}")
+        raise ValueError(f"speed must be finite and non-negative, got {speed}")
     if wave_damping < 0:
-        raise ValueError(f"wave_damping must be non-negative, got {wave_damping!r}")
+        raise ValueError(f"wave_damping must be non-negative, got {wave_damping}")
     if bilge_keel_breadth < 0:
-        raise ValueError(f"bilge_keel_breadth must be non-negative, got {bilge_keel_breadth!r}")
+        raise ValueError(f"bilge_keel_breadth must be non-negative, got {bilge_keel_breadth}")
     og = draught - kg
     if og >= draught:
-        raise ValueError(f"kg = {kg!r} puts the roll axis at or below the keel")
+        raise ValueError(f"kg = {kg} puts the roll axis at or below the keel")
 
     _check_range("block_coefficient", block_coefficient)
     _check_range("breadth/draught", breadth / draught)
@@ -473,7 +473,7 @@ def ikeda(
             raise ValueError("bilge_keel_extent (x aft, x fore) is needed with bilge keels")
         x_a, x_f = map(float, bilge_keel_extent)
         if not x_a < x_f:
-            raise ValueError(f"bilge_keel_extent must be (aft, fore) with aft < fore, got {bilge_keel_extent!r}")
+            raise ValueError(f"bilge_keel_extent must be (aft, fore) with aft < fore, got {bilge_keel_extent}")
         if x_a < xs[0] or x_f > xs[-1]:
             raise ValueError(
                 f"bilge keels from x = {x_a} to {x_f} m reach outside the hull sections ({xs[0]} to {xs[-1]} m)"

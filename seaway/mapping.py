@@ -263,7 +263,7 @@ def lewis_sigma_bounds(h0: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
     h0 = np.asarray(h0, dtype=float)
     if np.any(~np.isfinite(h0)) or np.any(h0 <= 0):
-        raise ValueError(f"H0 must be positive and finite, got {h0!r}")
+        raise ValueError(f"H0 must be positive and finite, got {h0}")
     lower = 3.0 * np.pi / 32.0 * (2.0 - np.minimum(h0, 1.0 / h0))
     upper = np.pi / 32.0 * (10.0 + h0 + 1.0 / h0)
     return lower, upper
@@ -293,7 +293,7 @@ def lewis_coefficients(h0: float | np.ndarray, sigma: float | np.ndarray) -> tup
     # at the upper bound the discriminant is zero; rounding may make it -1e-16
     disc = np.where((disc < 0) & (disc > -1e-12), 0.0, disc)
     if np.any(disc < 0):
-        raise ValueError(f"sigma {sigma!r} is above the Lewis upper bound for H0 {h0!r}")
+        raise ValueError(f"sigma {sigma} is above the Lewis upper bound for H0 {h0}")
     a3 = (-c1 + 3.0 + np.sqrt(disc)) / c1
     a1 = r * (1.0 + a3)
     return a1, a3
@@ -302,7 +302,7 @@ def lewis_coefficients(h0: float | np.ndarray, sigma: float | np.ndarray) -> tup
 def _check_positive(name: str, value: float) -> float:
     value = float(value)
     if not np.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be positive and finite, got {value!r}")
+        raise ValueError(f"{name} must be positive and finite, got {value}")
     return value
 
 
@@ -386,7 +386,7 @@ def lewis3(half_breadth: float, draught: float, area: float, centroid_z: float) 
     a = _check_positive("area", area)
     zc = float(centroid_z)
     if not (np.isfinite(zc) and -t < zc < 0):
-        raise ValueError(f"centroid_z must lie between -draught ({-t}) and 0, got {zc!r}")
+        raise ValueError(f"centroid_z must lie between -draught ({-t}) and 0, got {zc}")
     start = lewis(b, t, a)
 
     def unpack(p: np.ndarray) -> tuple[float, np.ndarray]:
@@ -460,15 +460,15 @@ def _check_contour(y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray
     if not (np.all(np.isfinite(y)) and np.all(np.isfinite(z))):
         raise ValueError("contour contains NaN or infinite values")
     if np.any(y < 0):
-        raise ValueError(f"half-breadth below zero at point {int(np.argmax(y < 0))}: {y[y < 0][0]!r}")
+        raise ValueError(f"half-breadth below zero at point {int(np.argmax(y < 0))}: {y[y < 0][0]}")
     if np.any(np.diff(z) < 0):
         i = int(np.argmax(np.diff(z) < 0))
         raise ValueError(f"z must not decrease from keel to waterline; it does between points {i} and {i + 1}")
     draught = -z[0]
     if draught <= 0:
-        raise ValueError(f"the first (keel) point must lie below the waterline, got z = {z[0]!r}")
+        raise ValueError(f"the first (keel) point must lie below the waterline, got z = {z[0]}")
     if abs(z[-1]) > 1e-9 * draught:
-        raise ValueError(f"the last point must lie on the waterline (z = 0), got z = {z[-1]!r}")
+        raise ValueError(f"the last point must lie on the waterline (z = 0), got z = {z[-1]}")
     if y[-1] <= 0:
         raise ValueError("zero half-breadth at the waterline cannot be mapped")
     if y[0] > 0:  # start the contour on the centreline
@@ -617,7 +617,7 @@ def close_fit(y: np.ndarray, z: np.ndarray, n_terms: int = 10, *, n_points: int 
             s_new = _constrained_step(s, theta, ys, ds, con, rhs_con, normal=False)
             theta_new, e = _project(s_new, theta, ys, ds)
         if not np.all(np.isfinite(s_new)) or s_new[0] <= 0:
-            raise ValueError(f"close-fit iteration diverged with N = {n_terms} (scale {s_new[0]!r})")
+            raise ValueError(f"close-fit iteration diverged with N = {n_terms} (scale {s_new[0]})")
         converged = e_old - e <= tol * e_old or e <= 1e-24 * t**2
         if e <= e_old:
             s, theta, e_old = s_new, theta_new, e

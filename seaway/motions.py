@@ -76,7 +76,7 @@ def mass_matrix(mass: float, kxx: float, kyy: float, kzz: float, kxz: float = 0.
     """
     for name, v in (("mass", mass), ("kxx", kxx), ("kyy", kyy), ("kzz", kzz)):
         if v is None or not (math.isfinite(float(v)) and float(v) > 0):
-            raise ValueError(f"{name} must be positive, got {v!r}")
+            raise ValueError(f"{name} must be positive, got {v}")
     m = np.diag([mass, mass, mass, mass * kxx ** 2, mass * kyy ** 2, mass * kzz ** 2]).astype(float)
     m[3, 5] = m[5, 3] = -mass * kxz * abs(kxz)
     return m
@@ -218,20 +218,20 @@ def _check_inputs(omega: Any, speed: Any, heading: Any, length: float, g: float)
         if v.ndim != 1 or v.size == 0:
             raise ValueError(f"{name} must be a scalar or a 1-D array, got shape {v.shape}")
         if not np.all(np.isfinite(v)):
-            raise ValueError(f"{name} must be finite, got {v[~np.isfinite(v)][0]!r}")
+            raise ValueError(f"{name} must be finite, got {v[~np.isfinite(v)][0]}")
     if np.any(omega <= 0):
-        raise ValueError(f"wave frequencies omega must be > 0 [rad/s], got {omega[omega <= 0][0]!r}")
+        raise ValueError(f"wave frequencies omega must be > 0 [rad/s], got {omega[omega <= 0][0]}")
     if np.any(speed < 0):
-        raise ValueError(f"speed must be >= 0 [m/s] (the heading gives the direction), got {speed[speed < 0][0]!r}")
+        raise ValueError(f"speed must be >= 0 [m/s] (the heading gives the direction), got {speed[speed < 0][0]}")
     fn = speed / math.sqrt(g * length)
     if np.any(fn > 1.0):
-        raise ValueError(f"speed {speed[fn > 1.0][0]!r} m/s is Froude number {fn.max():.3g} > 1: "
+        raise ValueError(f"speed {speed[fn > 1.0][0]} m/s is Froude number {fn.max():.3g} > 1: "
                          "strip theory is a theory for displacement ships")
     if np.any(fn > 0.4):
         warnings.warn(f"Froude number {fn.max():.3g} > 0.4: strip theory results are doubtful", UserWarning,
                       stacklevel=3)
     if np.any((heading < 0) | (heading > 360)):
-        raise ValueError(f"heading must lie within [0, 360] deg, got {heading[(heading < 0) | (heading > 360)][0]!r}")
+        raise ValueError(f"heading must lie within [0, 360] deg, got {heading[(heading < 0) | (heading > 360)][0]}")
     return omega, speed, heading
 
 
@@ -289,7 +289,7 @@ def rao(ship: Any, omega: Any, speed: Any = 0.0, heading: Any = 180.0, method: s
     if theory not in THEORIES:
         raise ValueError(f"theory must be one of {THEORIES}, got {theory!r}")
     if not (wave_amplitude > 0 and math.isfinite(wave_amplitude)):
-        raise ValueError(f"wave_amplitude must be positive [m], got {wave_amplitude!r}")
+        raise ValueError(f"wave_amplitude must be positive [m], got {wave_amplitude}")
     g = ship.g
     omega, speed, heading = _check_inputs(omega, speed, heading, ship.length, g)
     geo = ship.geometry()

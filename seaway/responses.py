@@ -51,7 +51,7 @@ __all__ = ["point_motions", "relative_motion", "tasaki_swell_up", "radiated_wave
 
 def _lever(rao: xr.Dataset, point: tuple[float, float, float]) -> tuple[float, float, float]:
     if len(point) != 3 or not all(math.isfinite(float(p)) for p in point):
-        raise ValueError(f"point must be three finite coordinates (x, y, z) [m], got {point!r}")
+        raise ValueError(f"point must be three finite coordinates (x, y, z) [m], got {point}")
     for key in ("x_g", "zg"):
         if key not in rao.attrs:
             raise ValueError(f"the RAO dataset lacks the attribute {key!r}; use the output of seaway.motions.rao")
@@ -172,7 +172,7 @@ def tasaki_swell_up(relative_amplitude: Any, omega_e: Any, block_coefficient: fl
     sa = np.asarray(relative_amplitude, dtype=float)
     we = np.abs(np.asarray(omega_e, dtype=float))
     if not length > 0:
-        raise ValueError(f"length must be positive, got {length!r}")
+        raise ValueError(f"length must be positive, got {length}")
     if np.any(sa < 0):
         raise ValueError("relative_amplitude must be >= 0 (an amplitude)")
     nd = we * math.sqrt(length / g)

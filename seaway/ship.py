@@ -96,7 +96,7 @@ def _positive(name: str, value: Any) -> float:
         raise ValueError(f"{name} is missing: give it (the radii of gyration are needed for the mass matrix)")
     v = float(value)
     if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name} must be a positive length [m], got {value!r}")
+        raise ValueError(f"{name} must be a positive length [m], got {value}")
     return v
 
 
@@ -173,18 +173,18 @@ class Ship:
         for nm in ("draught", "kg"):
             v = getattr(self, nm)
             if v is None or not math.isfinite(float(v)) or float(v) <= 0:
-                raise ValueError(f"{nm} must be a positive height above base [m], got {v!r}")
+                raise ValueError(f"{nm} must be a positive height above base [m], got {v}")
         for nm in ("kxx", "kyy", "kzz"):
             _positive(nm, getattr(self, nm))
         if not math.isfinite(float(self.trim)):
-            raise ValueError(f"trim must be finite [m], got {self.trim!r}")
+            raise ValueError(f"trim must be finite [m], got {self.trim}")
         for nm in ("roll_damping_ratio", "roll_damping_linear", "roll_damping_quadratic", "ikeda_roll_amplitude",
                    "bilge_keel_breadth"):
             v = float(getattr(self, nm))
             if not (math.isfinite(v) and v >= 0):
-                raise ValueError(f"{nm} must be >= 0, got {v!r}")
+                raise ValueError(f"{nm} must be >= 0, got {v}")
         if float(self.ikeda_roll_amplitude) > math.pi / 2:
-            raise ValueError(f"ikeda_roll_amplitude is in radians and must be below pi/2, got {self.ikeda_roll_amplitude!r}")
+            raise ValueError(f"ikeda_roll_amplitude is in radians and must be below pi/2, got {self.ikeda_roll_amplitude}")
         if self.bilge_keel_extent is not None:
             object.__setattr__(self, "bilge_keel_extent", tuple(float(v) for v in self.bilge_keel_extent))
         if self.rho is None:

@@ -59,7 +59,7 @@ def _positive(name: str, value: float) -> float:
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a positive number, got {value!r}") from None
     if not (math.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} must be finite and positive, got {value!r}")
+        raise ValueError(f"{name} must be finite and positive, got {value}")
     return v
 
 
@@ -72,7 +72,7 @@ def _omega_array(omega: ArrayLike) -> np.ndarray:
         raise ValueError(f"omega must be a scalar or a 1-D array of wave frequencies, got shape {w.shape}")
     if not np.all(np.isfinite(w)) or np.any(w < 0.0):
         bad = w[~(np.isfinite(w) & (w >= 0.0))] if w.ndim else w
-        raise ValueError(f"omega must be finite and >= 0 rad/s, got {bad!r}")
+        raise ValueError(f"omega must be finite and >= 0 rad/s, got {bad}")
     return w
 
 
@@ -111,13 +111,13 @@ def check_heading_degrees(heading: ArrayLike, name: str = "heading") -> np.ndarr
     """
     mu = np.asarray(heading, dtype=float)
     if not np.all(np.isfinite(mu)):
-        raise ValueError(f"{name} must be finite degrees, got {heading!r}")
+        raise ValueError(f"{name} must be finite degrees, got {heading}")
     a = np.abs(mu.ravel())
     if a.size and a.max() <= 2.0 * np.pi + 0.002:
         near = np.abs(a[:, None] - _RADIAN_MARKS[None, :]).min(axis=1) < 1e-6
         if np.any(a > 0.0) and np.all(near | (a == 0.0)):
             raise ValueError(
-                f"{name} looks like radians ({mu.ravel()[:6]!r}...); seaway takes headings in degrees "
+                f"{name} looks like radians ({mu.ravel()[:6]}...); seaway takes headings in degrees "
                 "(180 = head waves): pass numpy.rad2deg(...) of these values")
     return mu
 
@@ -182,7 +182,7 @@ def jonswap_normalisation(gamma: float) -> float:
 def _gamma(gamma: float) -> float:
     g = _positive("gamma", gamma)
     if g < 1.0:
-        raise ValueError(f"gamma (peakedness) must be >= 1, got {gamma!r}")
+        raise ValueError(f"gamma (peakedness) must be >= 1, got {gamma}")
     return g
 
 

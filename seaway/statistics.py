@@ -46,7 +46,7 @@ ArrayOrData = float | np.ndarray | xr.DataArray
 def _m0(m0: ArrayOrData, name: str = "m0") -> ArrayOrData:
     values = np.asarray(m0, dtype=float)
     if not np.all(np.isfinite(values)) or np.any(values < 0.0):
-        raise ValueError(f"{name} (spectral moment) must be finite and >= 0, got {m0!r}")
+        raise ValueError(f"{name} (spectral moment) must be finite and >= 0, got {m0}")
     return m0
 
 
@@ -77,7 +77,7 @@ def period_t1(m0: ArrayOrData, m1: ArrayOrData) -> ArrayOrData:
     """Mean (centroid) period T1 = 2 pi m0 / m1 [s] (moments over the frequency of interest)."""
     m1v = np.asarray(m1, dtype=float)
     if np.any(~np.isfinite(m1v)) or np.any(m1v <= 0.0):
-        raise ValueError(f"m1 must be finite and positive for a period, got {m1!r}")
+        raise ValueError(f"m1 must be finite and positive for a period, got {m1}")
     return 2.0 * np.pi * _m0(m0) / m1
 
 
@@ -85,7 +85,7 @@ def period_t2(m0: ArrayOrData, m2: ArrayOrData) -> ArrayOrData:
     """Mean zero-crossing period T2 = 2 pi sqrt(m0 / m2) [s]."""
     m2v = np.asarray(m2, dtype=float)
     if np.any(~np.isfinite(m2v)) or np.any(m2v <= 0.0):
-        raise ValueError(f"m2 must be finite and positive for a period, got {m2!r}")
+        raise ValueError(f"m2 must be finite and positive for a period, got {m2}")
     return 2.0 * np.pi * np.sqrt(_m0(m0) / m2)
 
 
@@ -105,7 +105,7 @@ def rayleigh_pdf(x: ArrayLike, m0: float) -> np.ndarray:
         f(x) [1/unit].
     """
     if not float(m0) > 0.0:
-        raise ValueError(f"m0 must be positive, got {m0!r}")
+        raise ValueError(f"m0 must be positive, got {m0}")
     x = np.asarray(x, dtype=float)
     if np.any(x < 0.0):
         raise ValueError("amplitudes x must be >= 0")
@@ -123,7 +123,7 @@ def rayleigh_exceedance(a: ArrayOrData, m0: ArrayOrData) -> ArrayOrData:
         Area of the spectrum [unit^2], > 0.
     """
     if np.any(np.asarray(a, dtype=float) < 0.0):
-        raise ValueError(f"threshold a must be >= 0, got {a!r}")
+        raise ValueError(f"threshold a must be >= 0, got {a}")
     m0v = np.asarray(_m0(m0), dtype=float)
     if np.any(m0v <= 0.0):
         raise ValueError("m0 must be positive for an exceedance probability")
@@ -169,7 +169,7 @@ def mean_of_highest(n: float, m0: ArrayOrData) -> ArrayOrData:
     """
     n = float(n)
     if not (math.isfinite(n) and n >= 1.0):
-        raise ValueError(f"n must be >= 1, got {n!r}")
+        raise ValueError(f"n must be >= 1, got {n}")
     ln = math.log(n)
     factor = math.sqrt(2.0 * ln) + n * math.sqrt(math.pi / 2.0) * special.erfc(math.sqrt(ln))
     return factor * np.sqrt(_m0(m0))

@@ -110,11 +110,11 @@ def trapezoid_weights(x: np.ndarray) -> np.ndarray:
     """
     x = np.asarray(x, dtype=float)
     if x.ndim != 1 or x.size < 2:
-        raise ValueError(f"need at least two stations, got x = {x!r}")
+        raise ValueError(f"need at least two stations, got x = {x}")
     dx = np.diff(x)
     if np.any(dx <= 0):
         i = int(np.argmax(dx <= 0))
-        raise ValueError(f"stations must be strictly increasing; x[{i + 1}] = {x[i + 1]!r} <= x[{i}] = {x[i]!r}")
+        raise ValueError(f"stations must be strictly increasing; x[{i + 1}] = {x[i + 1]} <= x[{i}] = {x[i]}")
     w = np.zeros_like(x)
     w[:-1] += 0.5 * dx
     w[1:] += 0.5 * dx
@@ -346,7 +346,7 @@ def hydromechanic_coefficients(sectional: xr.Dataset, omega_e: np.ndarray, speed
     omega_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
     speed_arr = np.asarray(speed, dtype=float)
     if np.any(~np.isfinite(speed_arr)) or np.any(speed_arr < 0):
-        raise ValueError(f"speed must be finite and >= 0 [m/s], got {speed!r}")
+        raise ValueError(f"speed must be finite and >= 0 [m/s], got {speed}")
     if np.any(omega_e == 0):
         raise ValueError("omega_e contains 0: the coefficients are undefined at zero encounter frequency")
     A, B = section_matrices(sectional)

@@ -62,7 +62,7 @@ def _check_finite_nonnegative(name: str, value: np.ndarray) -> None:
         raise ValueError(f"{name} contains NaN")
     if np.any(value < 0):
         bad = value[value < 0].flat[0]
-        raise ValueError(f"{name} must be >= 0, got {bad!r}")
+        raise ValueError(f"{name} must be >= 0, got {bad}")
 
 
 def _check_depth(depth: np.ndarray) -> None:
@@ -70,7 +70,7 @@ def _check_depth(depth: np.ndarray) -> None:
         raise ValueError("depth contains NaN (use numpy.inf for deep water)")
     if np.any(depth <= 0):
         bad = depth[depth <= 0].flat[0]
-        raise ValueError(f"depth must be > 0 (numpy.inf for deep water), got {bad!r}")
+        raise ValueError(f"depth must be > 0 (numpy.inf for deep water), got {bad}")
 
 
 def _solve_kh(y: np.ndarray) -> np.ndarray:
@@ -227,9 +227,9 @@ def group_velocity(omega: ArrayLike, depth: ArrayLike = np.inf, g: float = G) ->
 
 def _check_speed(speed: np.ndarray) -> None:
     if np.any(~np.isfinite(speed)):
-        raise ValueError(f"speed must be finite [m/s], got {speed!r}")
+        raise ValueError(f"speed must be finite [m/s], got {speed}")
     if np.any(speed < 0):
-        raise ValueError(f"speed must be >= 0 [m/s] (the heading gives the direction), got {speed[speed < 0].flat[0]!r}")
+        raise ValueError(f"speed must be >= 0 [m/s] (the heading gives the direction), got {speed[speed < 0].flat[0]}")
 
 
 def encounter_frequency(omega: ArrayLike, speed: ArrayLike, heading: ArrayLike,
@@ -321,7 +321,7 @@ def depth_function(k: ArrayLike, z: ArrayLike, depth: ArrayLike = np.inf) -> tup
     z = np.asarray(z, dtype=float)
     h = np.asarray(depth, dtype=float)
     if np.any(z > 1e-12):
-        raise ValueError(f"z must be <= 0 (below the still water surface), got {z[z > 1e-12].flat[0]!r}")
+        raise ValueError(f"z must be <= 0 (below the still water surface), got {z[z > 1e-12].flat[0]}")
     if np.any(np.isfinite(h) & (z < -h - 1e-12)):
         raise ValueError("z lies below the sea floor (z < -depth)")
     kb, zb, hb = np.broadcast_arrays(k, z, h)

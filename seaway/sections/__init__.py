@@ -79,7 +79,7 @@ def _check_mapping(section: Any) -> tuple[float, np.ndarray]:
     if coef.ndim != 1:
         raise ValueError(f"mapping coefficients must be a 1-D array (a1, a3, ...), got shape {coef.shape}")
     if not (np.isfinite(scale) and scale > 0):
-        raise ValueError(f"mapping scale M_s must be positive and finite, got {scale!r}")
+        raise ValueError(f"mapping scale M_s must be positive and finite, got {scale}")
     if not np.all(np.isfinite(coef)):
         raise ValueError("mapping coefficients must be finite")
     theta = np.linspace(0.0, 0.5 * np.pi, 721)
@@ -97,7 +97,7 @@ def _check_mapping(section: Any) -> tuple[float, np.ndarray]:
     outside = roots[np.abs(roots) > 1.0 + 1e-6]
     if outside.size or np.min(w.real) < -1e-9 * scale or np.max(w.imag) > 1e-9 * scale:
         raise ValueError(
-            f"the mapping (scale {scale!r}, coefficients {coef.tolist()!r}) does not describe a valid section: "
+            f"the mapping (scale {scale}, coefficients {coef.tolist()!r}) does not describe a valid section: "
             "the contour crosses the centre plane or the waterline, or the map is not conformal on it")
     if w[-1].real <= 0 or -w[0].imag <= 0:
         raise ValueError("the mapped section has zero breadth or zero draught")
@@ -218,9 +218,9 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
     the lid threshold.
     """
     if int(extrapolation) != extrapolation or extrapolation < 0:
-        raise ValueError(f"extrapolation must be a non-negative integer, got {extrapolation!r}")
+        raise ValueError(f"extrapolation must be a non-negative integer, got {extrapolation}")
     if int(n_segments) != n_segments or n_segments < 2:
-        raise ValueError(f"n_segments must be an integer >= 2, got {n_segments!r}")
+        raise ValueError(f"n_segments must be an integer >= 2, got {n_segments}")
     if richardson not in (None, True, False):
         raise ValueError(f"richardson must be True, False or None (default), got {richardson!r}")
     if graded not in (None, True, False):
@@ -455,9 +455,9 @@ def coefficients(section: Any, omega: Any, method: str = "ursell-tasai", rho: fl
     om = _check_omega(omega)
     for name, value in (("rho", rho), ("g", g)):
         if not (np.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be positive and finite, got {value!r}")
+            raise ValueError(f"{name} must be positive and finite, got {value}")
     if not np.isfinite(roll_axis_z):
-        raise ValueError(f"roll_axis_z must be finite, got {roll_axis_z!r}")
+        raise ValueError(f"roll_axis_z must be finite, got {roll_axis_z}")
     raw = METHODS[method](section, om**2 / g, **options)
     return _assemble(raw, om, float(rho), float(g), float(roll_axis_z), method)
 
@@ -523,6 +523,6 @@ def irregular_frequency_rectangle(breadth: float, draught: float, n: int = 1, g:
         omega [rad/s].
     """
     if not (breadth > 0 and draught > 0 and n >= 1):
-        raise ValueError(f"breadth, draught must be positive and n >= 1, got {breadth!r}, {draught!r}, {n!r}")
+        raise ValueError(f"breadth, draught must be positive and n >= 1, got {breadth}, {draught}, {n}")
     k = n * np.pi / breadth
     return float(np.sqrt(g * k / np.tanh(k * draught)))

@@ -167,9 +167,9 @@ def segments_from_offsets(y: np.ndarray, z: np.ndarray, n_lid: int | None = None
     size = max(np.ptp(y), np.ptp(z), 1e-300)
     tol = 1e-9 * size
     if np.any(y < -tol):
-        raise ValueError(f"half-breadths y must be >= 0, got min(y) = {y.min()!r}")
+        raise ValueError(f"half-breadths y must be >= 0, got min(y) = {y.min()}")
     if np.any(z > tol):
-        raise ValueError(f"heights z must be <= 0 (relative to the waterline), got max(z) = {z.max()!r}")
+        raise ValueError(f"heights z must be <= 0 (relative to the waterline), got max(z) = {z.max()}")
     y = np.clip(y, 0.0, None)
     z = np.clip(z, None, 0.0)
     if y[0] > tol:
@@ -191,7 +191,7 @@ def segments_from_offsets(y: np.ndarray, z: np.ndarray, n_lid: int | None = None
         if n_lid is None:
             n_lid = default_lid_segments(y, z)
         if int(n_lid) != n_lid or n_lid < 1:
-            raise ValueError(f"n_lid must be a positive integer, got {n_lid!r}")
+            raise ValueError(f"n_lid must be a positive integer, got {n_lid}")
         n_lid = int(n_lid)
         s = np.linspace(0.0, 1.0, n_lid + 1)
         ly = y[-1] * (waterline_grading(s) if graded_lid else s)
@@ -199,7 +199,7 @@ def segments_from_offsets(y: np.ndarray, z: np.ndarray, n_lid: int | None = None
     if y[-1] <= tol and z[-1] < -tol:
         return body, None
     raise ValueError(
-        f"the last offset point ({y[-1]!r}, {z[-1]!r}) must lie on the waterline (z = 0) "
+        f"the last offset point ({y[-1]}, {z[-1]}) must lie on the waterline (z = 0) "
         "or, for a submerged section, on the centre plane (y = 0)")
 
 

@@ -237,7 +237,7 @@ def solve(scale: float, coefficients: np.ndarray, nu: np.ndarray,
         If ``n_multipoles`` is not a positive integer.
     """
     if int(n_multipoles) != n_multipoles or n_multipoles < 1:
-        raise ValueError(f"n_multipoles must be a positive integer, got {n_multipoles!r}")
+        raise ValueError(f"n_multipoles must be a positive integer, got {n_multipoles}")
     n_multipoles = int(n_multipoles)
     coefficients = np.asarray(coefficients, dtype=float)
     nu = np.asarray(nu, dtype=float)
