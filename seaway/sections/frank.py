@@ -77,11 +77,11 @@ def waterline_grading(s: np.ndarray) -> np.ndarray:
     Maps equally spaced parameters s in [0, 1] (s = 1 at the waterline) to
     fractions g(s) with g(0) = 0, g(1) = 1, g'(0) = 1 and g'(s) = (1 - s)^2
     (1 + 8 s) >= 0: near the keel the spacing is the uniform one, in the
-    middle at most 1.69 times it, and at the waterline the distance of node
-    k from the end falls like (k/N)^3.  The interior lid makes the source
+    middle at most 1.69 times it, and the k-th node counted from the
+    waterline lies about 3 (k/N)^3 of the way back from it.  The interior lid makes the source
     density logarithmically singular where the lid meets the hull (see the
     module notes); with this grading the singular part of the
-    discretisation error drops below the third order in 1/N, so the nested
+    discretisation error is of higher order than (1/N)^3, so the nested
     Richardson extrapolation of :func:`seaway.sections.coefficients` sees a
     clean power series again.
 
