@@ -226,12 +226,11 @@ def test_energy_identity_frank_default():
 #: Accuracy setting per test section: finest of four nested segmentations, three Richardson levels.
 #: The near-rectangle close fit (bilge radius 0.12 m on a 10 m half-breadth) and the flatter forms need
 #: 768 segments for their coarsest level (96) to lie in the asymptotic range; the semicircle 384.
-ACCURATE_SEGMENTS = {"circle": 384, "lewis-H1.3": 768, "lewis-H0.6": 768, "s175-midship": 768,
-                     "rectangle-20x10": 768}
+ACCURATE_SEGMENTS = [384, 768, 768, 768, 768]
 
 
-@pytest.mark.parametrize("section", TEST_SECTIONS, ids=TEST_IDS)
-def test_energy_identity_frank_accuracy_setting(section):
+@pytest.mark.parametrize("section, n_segments", list(zip(TEST_SECTIONS, ACCURATE_SEGMENTS)), ids=TEST_IDS)
+def test_energy_identity_frank_accuracy_setting(section, n_segments):
     # N' = rho g^2/omega^3 (eta_a/x_a)^2 to 1e-6 over omega sqrt(b/g) = 0.1 .. 2.2, the upper half with
     # the irregular-frequency lid.  Damping from the pressure integral over the body, wave amplitude from
     # the far field of all sources (body and lid): two independent routes.  Four nested segmentations
@@ -240,10 +239,9 @@ def test_energy_identity_frank_accuracy_setting(section):
     # at most 6e-7 (semicircle, heave, 384 segments), 2e-7 or less for the others (768).  The roll form
     # (about z = -0.2 m) and the sway-roll coupling |N'_24| = rho g^2/omega^3 eta_s eta_r (the damping of
     # the antisymmetric pair has rank one) hold as well.
-    name = TEST_IDS[TEST_SECTIONS.index(section)]
     om = np.linspace(0.1, 2.2, 8) * np.sqrt(G / _half_breadth(section))
     ds = sections.coefficients(section, om, "frank", rho=RHO, g=G, roll_axis_z=-0.2,
-                               n_segments=ACCURATE_SEGMENTS[name], extrapolation=3)
+                               n_segments=n_segments, extrapolation=3)
     for mode in ("sway", "heave") + (() if section is CIRCLE else ("roll",)):
         err = np.abs(energy_error(ds, mode))
         assert np.max(err) < 1e-6, (mode, err)

@@ -285,7 +285,7 @@ def _frank(section: Any, nu: np.ndarray, n_segments: int = 24, lid: bool = True,
             band = use_grading == flag
             if not np.any(band):
                 continue
-            cy, cz = polygon(levels, 1, flag)
+            cy, cz = polygon(levels, 1, True) if flag else coarse
             h_max = float(np.max(np.hypot(np.diff(cy), np.diff(cz))))
             need = nu[band] * h_max / (2.0 * np.pi * MAX_SEGMENT_WAVELENGTH)
             factor[band] = 2 ** np.ceil(np.log2(np.maximum(need, 1.0))).astype(int)
